@@ -192,7 +192,9 @@ fn coefficients_mode_matches_frequency_domain_within_three_percent() {
 }
 
 /// `vortex_model = discrete vortex`: the steady roll amplitude (first
-/// harmonic over the last 16 of 40 periods) is within 10 % of the
+/// harmonic over the last 96 of 120 periods; 16-period windows scatter by
+/// 10-20 % from one run to the next, 96 periods by about 3 %, see
+/// `EDGE_STEPS_PER_PERIOD`) is within 10 % of the
 /// frequency-domain solution with the Morison coefficients at the five
 /// frequencies, and the mean vortex power is negative. The difference is
 /// the discrete vortex force's content beyond the first harmonic of a
@@ -214,7 +216,7 @@ fn discrete_vortex_mode_matches_frequency_domain_within_ten_percent() {
             }
             None => barge.insert(Barge::new(&p).unwrap()),
         };
-        let r = run(b, w, 40, 16, 50);
+        let r = run(b, w, 120, 96, 50);
         let fd = reference
             .model
             .solve_free(&Reference::data_of(b, w), 0.01, true)

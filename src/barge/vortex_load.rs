@@ -51,7 +51,7 @@
 //! after the barge step the edge solvers advance over the same interval with
 //! `U_i` linear between its values at the two ends. The lag is one internal
 //! step, at most `1/EDGE_STEPS_PER_PERIOD` of the reference period (a phase
-//! error under half a degree).
+//! error of 0.6 degree at most).
 //! The edge solvers have the parameters of [`EdgeParams::for_period`] for
 //! the reference period `2 pi / w_ref` (feeding, segment rules), which is
 //! where they are documented and tested.
@@ -67,16 +67,22 @@ use crate::edge_vortex::{morison_coefficients, EdgeParams, EdgeVortex, MorisonCo
 /// vortex mode.
 ///
 /// The isolated edge converges in the time step from 400 steps per cycle
-/// (tests/edge_vortex_convergence.rs), but coupled to the barge the edge
-/// sees a rougher `U(t)` (the discrete force's high-frequency content feeds
-/// back through the body acceleration: the rms of `U` minus its first
-/// harmonic is 15-20 % of the first harmonic at resonance) and needs more.
-/// Measured on the default barge at resonance (10 mm waves, `A_bar` of the
-/// starboard edge's first harmonic over cycles 24-40; the isolated edge
-/// gives 4.19 over the same cycles): 300 steps 5.2, 400 6.5, 500 4.4,
-/// 600 3.9, 700 4.1, 800 3.6, 1600 4.0, i.e. biased high below 500 and
-/// within the chaotic scatter of the point-vortex flow from 600 on.
-pub const EDGE_STEPS_PER_PERIOD: f64 = 800.0;
+/// (tests/edge_vortex_convergence.rs). Coupled to the barge, the roll
+/// amplitude's first harmonic over 96 periods (cycles 24-120) at five
+/// frequencies around resonance (10 mm waves, `cargo test --release --test
+/// barge_vortex discrete_vortex_mode -- --nocapture`) differs from the
+/// frequency-domain solution by, in %, at 3.80/4.05/4.33/4.60/4.90 rad/s:
+///
+/// | steps | 3.80 | 4.05 | 4.33 | 4.60 | 4.90 | mean |
+/// |------:|-----:|-----:|-----:|-----:|-----:|-----:|
+/// |   400 | -1.6 | -1.3 | -5.1 | -5.5 | -3.5 | -3.4 |
+/// |   600 | -0.9 | -1.8 | +0.3 | -5.0 | -0.4 | -1.6 |
+/// |   800 | -0.8 | +1.6 | -3.9 | +0.9 | -3.3 | -1.1 |
+///
+/// i.e. the same within the chaotic scatter of the point-vortex flow
+/// (about 3 % over 96 periods; 16-period windows scatter by 10-20 %) from
+/// 600 on, with a hint of a low bias at 400. 600 is used.
+pub const EDGE_STEPS_PER_PERIOD: f64 = 600.0;
 
 /// `A_bar`, `B_bar` of the right-angled edge: a universal pair (the KC
 /// exponent is 0 for the bilge), computed once per process.

@@ -276,6 +276,7 @@
 
 use std::fmt;
 
+mod induction;
 pub mod periodic;
 pub mod solver;
 

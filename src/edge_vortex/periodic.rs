@@ -325,12 +325,18 @@ impl Fourier {
         let mean = psi.iter().sum::<f64>() / m.max(1) as f64;
         let mut a = Vec::with_capacity(kmax);
         let mut b = Vec::with_capacity(kmax);
+        // theta = 2 pi k (j + 1/2) / M = pi n / M with n = k (2 j + 1) taken
+        // mod 2M: one table of the 2M angles pi n / M instead of a sine and
+        // a cosine per term.
+        let table: Vec<(f64, f64)> = (0..2 * m)
+            .map(|n| (PI * n as f64 / m as f64).sin_cos())
+            .collect();
         for k in 1..=kmax {
             let (mut ak, mut bk) = (0.0, 0.0);
             for (j, p) in psi.iter().enumerate() {
-                let th = k as f64 * (j as f64 + 0.5) * 2.0 * PI / m as f64;
-                ak += p * th.cos();
-                bk += p * th.sin();
+                let (sin, cos) = table[(k * (2 * j + 1)) % (2 * m)];
+                ak += p * cos;
+                bk += p * sin;
             }
             a.push(2.0 * ak / m as f64);
             b.push(2.0 * bk / m as f64);

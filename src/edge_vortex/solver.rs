@@ -9,6 +9,7 @@ use std::f64::consts::PI;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
+use super::induction::Blobs;
 use super::EdgeError;
 
 /// Numerical and physical parameters of one edge.
@@ -228,6 +229,9 @@ pub struct EdgeVortex {
     growing: bool,
     #[serde(skip)]
     scratch: Scratch,
+    /// The vortices as arrays for the induced-velocity sums (work buffers).
+    #[serde(skip)]
+    blobs: Blobs,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -283,6 +287,7 @@ impl EdgeVortex {
                 mid: Vec::with_capacity(cap + 1),
                 fast: Vec::with_capacity(cap + 1),
             },
+            blobs: Blobs::with_capacity(cap + 1),
             params,
         })
     }
@@ -306,7 +311,7 @@ impl EdgeVortex {
     /// Allocated vortex capacity (constant after construction: the rules
     /// keep the count below it, so stepping never allocates).
     pub fn allocated_capacity(&self) -> usize {
-        self.vortices.capacity()
+        self.vortices.capacity() + self.blobs.capacity()
     }
     /// Number of vortices.
     pub fn n_vortices(&self) -> usize {
@@ -806,6 +811,7 @@ impl EdgeVortex {
             let len = self.scratch.fast.len();
             self.scratch.fast.reserve_exact(cap - len);
         }
+        self.blobs.reserve(cap);
     }
 
     /// The release distance `r` of an element shed with the edge velocity
@@ -832,10 +838,11 @@ impl EdgeVortex {
             return (None, 0.0);
         }
         let r0 = self.release_distance(dt, ue);
+        let r_ann2 = (ANNIHILATION_RADIUS * r0).powi(2);
         let mut removed_impulse = 0.0;
         let mut removed_gamma = 0.0;
         self.vortices.retain(|v| {
-            let gone = v.gamma * ue < 0.0 && v.position.norm() < ANNIHILATION_RADIUS * r0;
+            let gone = v.gamma * ue < 0.0 && v.position.norm_sqr() < r_ann2;
             if gone {
                 removed_impulse += v.gamma * v.position.im;
                 removed_gamma += v.gamma;
@@ -959,13 +966,18 @@ impl EdgeVortex {
             s.start[i] = v.position;
         }
         self.velocities(u0, &mut s.k1);
-        let mut ratio: f64 = 0.0;
+        // The largest squared relative move, |v dt|^2 / min(eta, |zeta|)^2.
+        let mut ratio2: f64 = 0.0;
+        let lim2 = MAX_RELATIVE_MOVE * MAX_RELATIVE_MOVE;
         for (i, v) in self.vortices.iter().enumerate() {
-            let r = s.k1[i].norm() * dt / v.position.im.min(v.position.norm());
+            let (x, y) = (v.position.re, v.position.im);
+            let reach2 = (y * y).min(x * x + y * y);
+            let r2 = s.k1[i].norm_sqr() * (dt * dt) / reach2;
             // A non-finite ratio also marks the vortex as fast.
-            s.fast[i] = !(r <= MAX_RELATIVE_MOVE);
-            ratio = ratio.max(if r.is_finite() { r } else { f64::INFINITY });
+            s.fast[i] = !(r2 <= lim2);
+            ratio2 = ratio2.max(if r2.is_finite() { r2 } else { f64::INFINITY });
         }
+        let ratio = ratio2.sqrt();
         let n_sub = if ratio.is_finite() {
             ((ratio / MAX_RELATIVE_MOVE).ceil() as usize).clamp(1, MAX_SUBSTEPS)
         } else {
@@ -985,6 +997,7 @@ impl EdgeVortex {
                         self.vortices[i].position = s.start[i] + s.k1[i] * ta;
                     }
                 }
+                self.blobs.reload_positions(&self.vortices);
                 for i in 0..n {
                     if s.fast[i] {
                         s.k2[i] = self.velocity_of(i, ua);
@@ -1000,6 +1013,7 @@ impl EdgeVortex {
                         self.vortices[i].position = s.start[i] + s.k1[i] * tb;
                     }
                 }
+                self.blobs.reload_positions(&self.vortices);
                 for i in 0..n {
                     if s.fast[i] {
                         let kb = self.velocity_of(i, ub);
@@ -1034,73 +1048,53 @@ impl EdgeVortex {
         self.scratch = s;
     }
 
-    /// Velocity of vortex `i` alone (the same terms as [`Self::velocities`]).
+    /// Velocity of vortex `i` alone (the same terms as [`Self::velocities`])
+    /// from the positions last loaded into the blob arrays.
     fn velocity_of(&self, i: usize, u: f64) -> Complex64 {
-        let vs = &self.vortices;
-        let vi = vs[i];
-        let (zi, gi, ci) = (vi.position, vi.gamma, vi.core);
-        let eta = zi.im;
-        let image = -gi * eta / (PI * (4.0 * eta * eta + ci * ci));
-        let routh = Complex64::new(0.0, -gi * (self.lambda - 1.0) / (4.0 * PI)) / zi;
-        let mut w = Complex64::new(u + image, 0.0) + routh;
-        let inv2pi = 1.0 / (2.0 * PI);
-        for (j, vj) in vs.iter().enumerate() {
-            if j == i {
-                continue;
-            }
-            let s2 = 0.5 * (ci * ci + vj.core * vj.core);
-            let d = zi - vj.position;
-            let e = zi - vj.position.conj();
-            let ab = d.conj() / (d.norm_sqr() + s2) - e.conj() / (e.norm_sqr() + s2);
-            w += Complex64::new(-ab.im, ab.re) * (vj.gamma * inv2pi);
-        }
-        let r2 = zi.norm_sqr().max(f64::MIN_POSITIVE);
-        w.conj() / (self.map2 * r2.powf(self.lambda - 1.0))
+        self.finish_velocity(&self.vortices[i], u, self.blobs.induced(i))
     }
 
     /// Velocities `d zeta_n/dt` of all vortices in the mapped plane:
     ///
     /// `conj(d zeta_n/dt) = [ U + sum_{m != n} (i Gamma_m/2pi)(1/(zeta_n - zeta_m)
     ///  - 1/(zeta_n - conj zeta_m)) - i Gamma_n/(2 pi (zeta_n - conj zeta_n))
-    ///  - i Gamma_n (lambda - 1)/(4 pi zeta_n) ] / |dz/dzeta|^2`.
-    fn velocities(&self, u: f64, out: &mut [Complex64]) {
-        let vs = &self.vortices;
-        let n = vs.len();
-        let inv2pi = 1.0 / (2.0 * PI);
-        let routh = (self.lambda - 1.0) / (4.0 * PI);
-        for (o, v) in out.iter_mut().zip(vs) {
-            let eta = v.position.im;
-            let c2 = v.core * v.core;
-            // Own image (blob-regularised): -Gamma eta / (pi (4 eta^2 + core^2)).
-            let image = -v.gamma * eta / (PI * (4.0 * eta * eta + c2));
-            // Routh correction: -i Gamma (lambda-1) / (4 pi zeta).
-            let r = Complex64::new(0.0, -v.gamma * routh) / v.position;
-            *o = Complex64::new(u + image, 0.0) + r;
+    ///  - i Gamma_n (lambda - 1)/(4 pi zeta_n) ] / |dz/dzeta|^2`
+    /// (the sum over the other vortices in [`super::induction`]).
+    fn velocities(&mut self, u: f64, out: &mut [Complex64]) {
+        self.blobs.load(&self.vortices, self.params.length_scale);
+        self.blobs.induce_all();
+        for (i, (o, v)) in out.iter_mut().zip(&self.vortices).enumerate() {
+            *o = self.finish_velocity(v, u, self.blobs.sum(i));
         }
-        for i in 0..n {
-            let (zi, gi, ci) = (vs[i].position, vs[i].gamma, vs[i].core);
-            let mut wi = Complex64::new(0.0, 0.0);
-            for j in (i + 1)..n {
-                let (zj, gj, cj) = (vs[j].position, vs[j].gamma, vs[j].core);
-                let s2 = 0.5 * (ci * ci + cj * cj);
-                let d = zi - zj;
-                let e = zi - zj.conj();
-                let a = d.conj() / (d.norm_sqr() + s2);
-                let b = e.conj() / (e.norm_sqr() + s2);
-                // Effect of j on i: (i Gamma_j / 2 pi)(a - b);
-                // of i on j: (i Gamma_i / 2 pi)(-a + conj b).
-                let ab = a - b;
-                wi += Complex64::new(-ab.im, ab.re) * (gj * inv2pi);
-                let ba = b.conj() - a;
-                out[j] += Complex64::new(-ba.im, ba.re) * (gi * inv2pi);
-            }
-            out[i] += wi;
-        }
-        let pw = self.lambda - 1.0;
-        for (o, v) in out.iter_mut().zip(vs) {
-            let r2 = v.position.norm_sqr().max(f64::MIN_POSITIVE);
-            let metric = self.map2 * r2.powf(pw);
-            *o = o.conj() / metric;
+    }
+
+    /// The velocity of vortex `v` from the induction sum `(re, im)` (the
+    /// other vortices and the own image,
+    /// `-Gamma eta / (pi (4 eta^2 + core^2))`): adds `U` and the Routh correction
+    /// `-i Gamma (lambda - 1)/(4 pi zeta)`, conjugates and divides by
+    /// `|dz/dzeta|^2 = map2 |zeta|^(2 lambda - 2)`.
+    #[inline]
+    fn finish_velocity(&self, v: &Vortex, u: f64, (re, im): (f64, f64)) -> Complex64 {
+        let (x, y) = (v.position.re, v.position.im);
+        let r2 = (x * x + y * y).max(f64::MIN_POSITIVE);
+        let routh = v.gamma * (self.lambda - 1.0) / (4.0 * PI * r2);
+        let w_re = u + re - routh * y;
+        let w_im = im - routh * x;
+        let inv_metric = 1.0 / (self.map2 * self.radial_power(r2));
+        Complex64::new(w_re * inv_metric, -w_im * inv_metric)
+    }
+
+    /// `r2^(lambda - 1)`: a square root for the right angle, `r2` for the
+    /// flat plate, a power otherwise.
+    #[inline]
+    fn radial_power(&self, r2: f64) -> f64 {
+        let p = self.lambda - 1.0;
+        if p == 0.5 {
+            r2.sqrt()
+        } else if p == 1.0 {
+            r2
+        } else {
+            r2.powf(p)
         }
     }
 
@@ -1204,7 +1198,8 @@ pub const MAX_STRENGTH_JUMP: f64 = 4.0;
 /// `~ |zeta|^(2 - 2 lambda)` would make its force contribution
 /// `Gamma d(eta)/dt` spike while its impulse `Gamma eta` is negligible.
 fn absorbed(v: &Vortex, core_factor: f64) -> bool {
-    !(v.position.im > 0.0) || v.position.norm() < EDGE_ABSORPTION * v.core / core_factor
+    let r = EDGE_ABSORPTION * v.core / core_factor;
+    !(v.position.im > 0.0) || v.position.norm_sqr() < r * r
 }
 
 /// Edge absorption radius in release distances (see the module docs).
