@@ -68,11 +68,13 @@ def test_coefficients_mode_matches_frequency_domain(make_slave):
 def test_discrete_vortex_mode_at_resonance(make_slave):
     """The live edge solvers at the roll resonance: within 10 % of the
     frequency-domain solution with the Morison coefficients; well below the
-    potential-flow roll."""
+    potential-flow roll. The first harmonic is fitted over 96 periods: the
+    point-vortex flow is chaotic and 16-period windows scatter by 10-20 %
+    (EDGE_STEPS_PER_PERIOD in src/barge/vortex_load.rs)."""
     w = 4.33
     (reference,) = cli_vortex_roll([w])
     s = make_slave("discrete")
-    roll, power = steady_roll(s, w, 2, periods=40)
+    roll, power = steady_roll(s, w, 2, periods=120, window=96)
     rel = roll / reference - 1
     print(f"discrete vortex: FMU {roll:.5f} rad, frequency domain {reference:.5f} rad ({rel:+.2%})")
     assert abs(rel) < 0.10, (roll, reference)
