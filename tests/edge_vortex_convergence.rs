@@ -19,36 +19,38 @@
 //! module docs of `edge_vortex`; shedding-parameter changes up to 15 % at
 //! 90 degrees and 17 % at 0 degrees, cycle-to-cycle change 0.1-10).
 //!
-//! Measured (medians of per-cycle `A_bar` +- standard error):
-//!
-//! Time step, 1000 cycles, `EDGE_STEPS=200` (base, dt/2, dt/4, dt/8):
-//!
-//! | steps per cycle | right angle A_bar | flat plate A_bar |
-//! | --- | --- | --- |
-//! | 200 | 4.171 +- 0.068 | 14.941 +- 0.058 |
-//! | 400 | 4.282 +- 0.076 | 16.507 +- 0.040 |
-//! | 800 | 4.160 +- 0.079 | 16.531 +- 0.044 |
-//! | 1600 | 4.156 +- 0.079 | 16.167 +- 0.068 |
-//!
-//! Shedding parameters at the default 400 steps, 600 cycles
-//! (`EDGE_STEPS=400 EDGE_CYCLES=600`), change of `A_bar` from the base:
+//! Measured (medians of per-cycle `A_bar` +- standard error), 1000 cycles
+//! at 400 steps per cycle (`EDGE_CYCLES=1000 EDGE_STEPS=400`, 2026-12-15,
+//! with the pairwise induced-velocity sum of `edge_vortex::induction`; the
+//! whole table takes 3 minutes):
 //!
 //! | variant | right angle A_bar (change) | flat plate A_bar (change) |
 //! | --- | --- | --- |
-//! | base | 4.324 +- 0.092 | 16.581 +- 0.054 |
-//! | release factor 0.5 | 3.992 (-7.7 %) | 16.399 (-1.1 %) |
-//! | release factor 2 | 4.442 (+2.7 %) | 15.352 (-7.4 %) |
-//! | 40 feeds per cycle | 3.978 (-8.0 %) | 14.580 (-12.1 %) |
-//! | core factor 0.5 | 4.246 (-1.8 %) | 16.373 (-1.3 %) |
-//! | core factor 2 | 4.100 (-5.2 %) | 15.124 (-8.8 %) |
+//! | base | 4.240 +- 0.073 | 16.584 +- 0.032 |
+//! | dt/2 | 4.257 (+0.4 %) | 16.352 (-1.4 %) |
+//! | dt/4 | 4.257 (+0.4 %) | 16.466 (-0.7 %) |
+//! | release factor 0.5 | 3.981 (-6.1 %) | 16.415 (-1.0 %) |
+//! | release factor 2 | 4.481 (+5.7 %) | 15.898 (-4.1 %) |
+//! | 10 feeds per cycle | 4.126 (-2.7 %) | 16.239 (-2.1 %) |
+//! | 40 feeds per cycle | 4.319 (+1.9 %) | 15.759 (-5.0 %) |
+//! | 80 feeds per cycle | 4.254 (+0.3 %) | 15.369 (-7.3 %) |
+//! | core factor 0.5 | 4.208 (-0.7 %) | 16.018 (-3.4 %) |
+//! | core factor 2 | 4.206 (-0.8 %) | 15.032 (-9.4 %) |
 //!
-//! `B_bar` (base 0.054 +- 0.007 right angle, 0.581 +- 0.003 flat plate)
-//! moves by up to 0.019 (right angle, 4.3 % of the fundamental
-//! `|(A_bar, pi^2 B_bar)|`) and 0.05 (flat plate, 2.8 %). Cycle-to-cycle change
-//! of the fundamental: 0.24-2.07 (right angle), 0.02-0.58 (flat plate).
-//! Harmonic share 0.09-0.11 (right angle), 0.17-0.22 (flat plate).
-//! So the time step converges (to about 2 %, the statistical error) from
-//! 400 steps per cycle; the shedding parameters and the periodic state do not.
+//! `B_bar` (base 0.052 +- 0.005 right angle, 0.583 +- 0.002 flat plate)
+//! moves by up to 0.031 (right angle, 7 % of the fundamental
+//! `|(A_bar, pi^2 B_bar)|`) and 0.08 (flat plate, 4 %). Cycle-to-cycle change
+//! of the fundamental: 0.10-1.8 (right angle), 0.01-0.56 (flat plate).
+//! Harmonic share 0.09-0.12 (right angle), 0.17-0.22 (flat plate).
+//! So the time step converges (within 2 %, about the statistical error)
+//! from 400 steps per cycle for both angles, and at the right angle the
+//! feeding interval and the core size move `A_bar` by at most 2.7 %; the
+//! release factor (6 %), the flat plate's shedding parameters (up to 9 %)
+//! and the periodic state do not meet the criteria.
+//! An earlier table (before the induced-velocity sum was rewritten, 600
+//! cycles, same parameters) gave the right angle 4.32 +- 0.09 for the base
+//! and -8.0 to +2.7 % for the variants: the same picture within the
+//! statistics, since the chaotic trajectories change with the rounding.
 //!
 //! Feeding intervals per cycle 10 / 20 / 40 / 80 at 400 steps (400 cycles
 //! for 10 and 80): right angle 4.06 / 4.32 / 3.98 / 4.47, flat plate 16.41 /
