@@ -43,7 +43,10 @@
 //! Mutual interactions are regularised with a blob core `s`
 //! (`1/d -> conj d/(|d|^2 + s^2)`), `s^2` the mean of the two vortices'
 //! squared cores; each core is `core_factor` times the release distance at
-//! birth, so the regularisation scales with the flow.
+//! birth, so the regularisation scales with the flow. The sum over the
+//! pairs, the cost of a step, is written out in `induction` (each pair
+//! evaluated once with one division, in fixed-order 4-lane partial sums:
+//! the same bits on every machine).
 //!
 //! # Kutta condition and the growing vortex (eq. 13)
 //!
@@ -54,10 +57,11 @@
 //! U_e = U - (1/pi) sum_n Gamma_n eta_n / |zeta_n|^2 = 0.
 //! ```
 //!
-//! (In the code each term is regularised with the vortex's blob core,
-//! `|zeta_n|^2 -> |zeta_n|^2 + s_n^2`, consistently with the velocities, so
-//! a vortex swept back close to the edge cannot demand an unbounded shed
-//! circulation.)
+//! (The code uses this point-vortex form, without the blob cores of the
+//! velocities: `EdgeVortex::kutta_residual`. A vortex swept back close to
+//! the edge cannot demand an unbounded shed circulation because it is
+//! absorbed there, or annihilated by the new shear layer, first: see the
+//! near-edge rules below.)
 //!
 //! At each step, at time `t`, a new element is released at
 //! `zeta_s = r e^{i phi}`, on the tangent to the face the flow comes from:
