@@ -30,7 +30,12 @@
 //! image. For it to stay finite every half squared core is floored at
 //! `(1e-12 L)^2` (`L` the map's length scale), far below any core the
 //! shedding rules make (of the order of a release distance), so point
-//! vortices (core 0) get their exact image to round-off.
+//! vortices (core 0) get their exact image to round-off. The product
+//! `N_d N_e` bounds the dynamic range: separations and cores must lie
+//! between about 1e-75 and 1e75 (metres, the unit of `zeta`), far beyond
+//! any flow the solver makes
+//! (release distances of millimetres to metres); outside it the sums
+//! overflow and the step reports a non-finite state.
 //!
 //! The vortices are copied into a structure of arrays padded with inert
 //! blobs (zero strength, unit core, off the wall), and each sum runs in
@@ -84,11 +89,15 @@ fn first_group(i: usize) -> usize {
     (i + 1) / LANES * LANES
 }
 
-/// The factor of the first group of row `i`: 0 for the lanes `j <= i`
-/// (pairs counted by an earlier row, or the vortex itself), 1 otherwise.
+/// All bits set: the mask of a lane that counts.
+const KEEP: f64 = f64::from_bits(u64::MAX);
+
+/// The bit mask of the first group of row `i`: cleared for the lanes
+/// `j <= i` (pairs counted by an earlier row, or the vortex itself, whose
+/// `1/(N_d N_e)` the mask discards whatever it is), set otherwise.
 fn first_mask(i: usize) -> [f64; LANES] {
     let start = first_group(i);
-    std::array::from_fn(|l| if start + l > i { 1.0 } else { 0.0 })
+    std::array::from_fn(|l| if start + l > i { KEEP } else { 0.0 })
 }
 
 /// Buffer length for `n` vortices: a whole number of lane groups, and room
@@ -221,8 +230,8 @@ impl Blobs {
                 let dx2 = dx * dx;
                 let nd = dx2 + dy * dy + s2;
                 let ne = dx2 + ey * ey + s2;
-                let p = mask / (nd * ne);
-                mask = f64x4::ONE;
+                let p = (f64x4::ONE / (nd * ne)) & mask;
+                mask = f64x4::splat(KEEP);
                 let t1 = dy * (ne * p);
                 let t2 = ey * (nd * p);
                 let w = dx * p;
@@ -246,6 +255,7 @@ impl Blobs {
         self.re.fill(0.0);
         self.im.fill(0.0);
         let one = _mm256_set1_pd(1.0);
+        let keep = _mm256_set1_pd(KEEP);
         for i in 0..n {
             let (yi, hi, gi) = (self.y[i], self.h[i], self.g[i]);
             let (xv, yv) = (_mm256_set1_pd(self.x[i]), _mm256_set1_pd(yi));
@@ -285,8 +295,8 @@ impl Blobs {
                 let dx2 = _mm256_mul_pd(dx, dx);
                 let nd = _mm256_add_pd(_mm256_add_pd(dx2, _mm256_mul_pd(dy, dy)), s2);
                 let ne = _mm256_add_pd(_mm256_add_pd(dx2, _mm256_mul_pd(ey, ey)), s2);
-                let p = _mm256_div_pd(mask, _mm256_mul_pd(nd, ne));
-                mask = one;
+                let p = _mm256_and_pd(_mm256_div_pd(one, _mm256_mul_pd(nd, ne)), mask);
+                mask = keep;
                 let t1 = _mm256_mul_pd(dy, _mm256_mul_pd(ne, p));
                 let t2 = _mm256_mul_pd(ey, _mm256_mul_pd(nd, p));
                 let w = _mm256_mul_pd(dx, p);
@@ -444,5 +454,28 @@ mod tests {
                 assert_eq!(p.1.to_bits(), d.1.to_bits(), "im, n {n}, vortex {i}");
             }
         }
+    }
+
+    /// A point vortex (core 0) on a length scale so small that the floored
+    /// core underflows to zero: its own pair (`1/0`) is masked, its image
+    /// stays exact.
+    #[test]
+    fn point_vortex_at_tiny_scale_stays_finite() {
+        let v = |x: f64, y: f64, gamma: f64| Vortex {
+            position: Complex64::new(x, y),
+            gamma,
+            core: 0.0,
+            segment: 0,
+            birth: 0.0,
+        };
+        let vs = [v(0.0, 1e-60, 0.3), v(2e-60, 3e-60, -0.2)];
+        let mut b = Blobs::with_capacity(2);
+        b.load(&vs, 1e-200);
+        b.induce_all();
+        let (re, im) = b.sum(0);
+        assert!(re.is_finite() && im.is_finite(), "{re} {im}");
+        // Own image -Gamma/(4 pi eta) plus the other vortex's induction.
+        let image = -0.3 / (4.0 * PI * 1e-60);
+        assert!(re.abs() > 0.1 * image.abs(), "{re} vs image {image}");
     }
 }
