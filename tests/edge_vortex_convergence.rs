@@ -46,7 +46,13 @@
 //! from 400 steps per cycle for both angles, and at the right angle the
 //! feeding interval and the core size move `A_bar` by at most 2.7 %; the
 //! release factor (6 %), the flat plate's shedding parameters (up to 9 %)
-//! and the periodic state do not meet the criteria.
+//! and the periodic state do not meet the criteria. The release factor's
+//! effect does not vanish with the time step (right angle, 1000 cycles,
+//! release factor 0.5 / 2 against the base of the same step): 800 steps
+//! 3.866 / 4.535 against 4.257 (-9.2 / +6.5 %), 1600 steps 3.818 / 4.457
+//! against 4.257 (-10.3 / +4.7 %): where the new element is put relative to
+//! one step's fluid travel is a parameter of the shedding model itself, not
+//! a discretisation error.
 //! An earlier table (before the induced-velocity sum was rewritten, 600
 //! cycles, same parameters) gave the right angle 4.32 +- 0.09 for the base
 //! and -8.0 to +2.7 % for the variants: the same picture within the

@@ -1000,9 +1000,10 @@ enum Excitation {
 }
 
 /// Work buffers of the integrator (not part of the state: skipped by serde,
-/// ignored by `==`, resized on first use).
+/// ignored by `==`, resized on first use): the stage vectors, and the copy of
+/// the live edges a failed step restores (reused from step to step).
 #[derive(Debug, Clone, Default)]
-struct Scratch(Vec<f64>);
+struct Scratch(Vec<f64>, Option<vortex_load::LiveEdges>);
 
 impl PartialEq for Scratch {
     fn eq(&self, _: &Scratch) -> bool {
@@ -1383,8 +1384,17 @@ impl Barge {
             backup.copy_from_slice(&self.state);
             self.waves.backup();
             // The live edges are restored from this copy if the step fails
-            // (one clone of the vortex lists per communication step).
-            let live_backup = self.vortex.as_ref().and_then(|v| v.live.as_ref()).cloned();
+            // (copied into the buffers of the last step's copy: no allocation
+            // once the vortex counts have been reached).
+            let mut live_backup = std::mem::take(&mut self.scratch.1);
+            match (
+                self.vortex.as_ref().and_then(|v| v.live.as_ref()),
+                &mut live_backup,
+            ) {
+                (Some(live), Some(b)) => b.copy_from(live),
+                (Some(live), b) => *b = Some(live.clone()),
+                (None, b) => *b = None,
+            }
             let mut failure: Option<BargeError> = None;
             self.waves.set_internal_step(dt);
             let t_start = self.time;
@@ -1435,14 +1445,18 @@ impl Barge {
                     Excitation::Phasor => self.waves.align(self.time),
                     Excitation::Direct => self.waves.seed(self.time),
                 }
+                self.scratch.1 = live_backup;
             } else {
                 y.copy_from_slice(backup);
                 self.state = y;
                 self.waves.restore();
-                if let Some(v) = self.vortex.as_mut() {
-                    v.live = live_backup;
+                if let (Some(v), Some(b)) = (self.vortex.as_mut(), live_backup.as_ref()) {
+                    if let Some(live) = v.live.as_mut() {
+                        live.copy_from(b);
+                    }
                 }
                 self.scratch.0 = scratch;
+                self.scratch.1 = live_backup;
                 return Err(failure.unwrap_or_else(|| {
                     BargeError::Numerical(format!(
                         "non-finite state in the step from t = {t_start} by {h}"

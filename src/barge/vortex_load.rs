@@ -126,6 +126,17 @@ pub struct LiveEdges {
     pub held: [f64; 2],
 }
 
+impl LiveEdges {
+    /// Make `self` equal to `src` in the buffers it already has (no
+    /// allocation once they are large enough): the failed-step backup.
+    pub fn copy_from(&mut self, src: &LiveEdges) {
+        for (e, s) in self.edges.iter_mut().zip(&src.edges) {
+            e.copy_flow_from(s);
+        }
+        self.held = src.held;
+    }
+}
+
 /// The vortex load of a running barge.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct VortexLoad {

@@ -292,6 +292,41 @@ impl EdgeVortex {
         })
     }
 
+    /// Make `self`'s flow equal to `src`'s (`==` holds afterwards), reusing
+    /// `self`'s vortex buffer: no allocation once its capacity suffices, as
+    /// it does between two edges of the same parameters. For saving and
+    /// restoring a state without a clone per step.
+    pub fn copy_flow_from(&mut self, src: &EdgeVortex) {
+        let EdgeVortex {
+            params,
+            lambda,
+            map2,
+            vortices,
+            time,
+            u,
+            segment,
+            side,
+            segment_start,
+            sum_gamma_eta,
+            removed_gamma,
+            growing,
+            scratch: _,
+            blobs: _,
+        } = src;
+        self.params.clone_from(params);
+        self.lambda = *lambda;
+        self.map2 = *map2;
+        self.vortices.clone_from(vortices);
+        self.time = *time;
+        self.u = *u;
+        self.segment = *segment;
+        self.side = *side;
+        self.segment_start = *segment_start;
+        self.sum_gamma_eta = *sum_gamma_eta;
+        self.removed_gamma = *removed_gamma;
+        self.growing = *growing;
+    }
+
     /// The parameters.
     pub fn params(&self) -> &EdgeParams {
         &self.params
@@ -1234,6 +1269,33 @@ mod tests {
             assert!(g != 0.0);
             let res = e.kutta_residual(0.8);
             assert!(res.abs() < 1e-12, "deg {deg}: residual {res}");
+        }
+    }
+
+    /// `copy_flow_from` restores a saved flow in place: equal afterwards,
+    /// the same continuation to the bit, and no new vortex buffer.
+    #[test]
+    fn copy_flow_from_restores_in_place() {
+        let p = EdgeParams::for_period(0.5 * PI, 1.0, 2.0);
+        let u = |k: usize| 0.5 * (2.0 * PI * k as f64 / 200.0).sin();
+        let mut a = EdgeVortex::new(p, 0.0, 0.0).unwrap();
+        for k in 0..500 {
+            a.step(0.01, u(k + 1)).unwrap();
+        }
+        let saved = a.clone();
+        let capacity = a.allocated_capacity();
+        for k in 500..560 {
+            a.step(0.01, u(k + 1)).unwrap();
+        }
+        assert!(a != saved);
+        a.copy_flow_from(&saved);
+        assert!(a == saved);
+        assert_eq!(a.allocated_capacity(), capacity);
+        let mut b = saved.clone();
+        for k in 500..560 {
+            let fa = a.step(0.01, u(k + 1)).unwrap().force;
+            let fb = b.step(0.01, u(k + 1)).unwrap().force;
+            assert_eq!(fa.to_bits(), fb.to_bits(), "step {k}");
         }
     }
 }
