@@ -81,6 +81,17 @@ impl PartialEq for Blobs {
     }
 }
 
+/// One lane group of a row of the pair sums (see [`Blobs::row_groups`]).
+struct Group<'a> {
+    x: &'a [f64; LANES],
+    y: &'a [f64; LANES],
+    g: &'a [f64; LANES],
+    yg: &'a [f64; LANES],
+    h: &'a [f64; LANES],
+    re: &'a mut [f64; LANES],
+    im: &'a mut [f64; LANES],
+}
+
 /// The lane group holding vortex `i + 1`: row `i` of the pair sums starts
 /// there, at a whole group, so that every row loads and stores the sums at
 /// the same aligned offsets (a store to a group is then read back by the
@@ -201,6 +212,29 @@ impl Blobs {
         self.induce_all_lanes();
     }
 
+    /// The lane groups of row `i` of the pair sums, from [`first_group`]
+    /// to the end of the buffers: the other vortices' data and their sums.
+    fn row_groups(&mut self, i: usize) -> impl Iterator<Item = Group<'_>> {
+        let start = first_group(i);
+        fn groups(v: &[f64], start: usize) -> std::slice::Iter<'_, [f64; LANES]> {
+            v[start..].as_chunks::<LANES>().0.iter()
+        }
+        (groups(&self.x, start).zip(groups(&self.y, start)))
+            .zip(groups(&self.g, start).zip(groups(&self.yg, start)))
+            .zip(groups(&self.h, start))
+            .zip(self.re[start..].as_chunks_mut::<LANES>().0)
+            .zip(self.im[start..].as_chunks_mut::<LANES>().0)
+            .map(|(((((x, y), (g, yg)), h), re), im)| Group {
+                x,
+                y,
+                g,
+                yg,
+                h,
+                re,
+                im,
+            })
+    }
+
     /// [`Self::induce_all`] on `wide`'s portable 4-lane vectors.
     fn induce_all_lanes(&mut self) {
         let n = self.n;
@@ -213,15 +247,16 @@ impl Blobs {
             let mut acc_re = f64x4::ZERO;
             let mut acc_im = f64x4::ZERO;
             let mut mask = f64x4::from(first_mask(i));
-            let start = first_group(i);
-            let rows = (self.x[start..].as_chunks::<LANES>().0.iter())
-                .zip(self.y[start..].as_chunks::<LANES>().0)
-                .zip(self.g[start..].as_chunks::<LANES>().0)
-                .zip(self.yg[start..].as_chunks::<LANES>().0)
-                .zip(self.h[start..].as_chunks::<LANES>().0)
-                .zip(self.re[start..].as_chunks_mut::<LANES>().0)
-                .zip(self.im[start..].as_chunks_mut::<LANES>().0);
-            for ((((((x, y), g), yg), h), re), im) in rows {
+            for Group {
+                x,
+                y,
+                g,
+                yg,
+                h,
+                re,
+                im,
+            } in self.row_groups(i)
+            {
                 let y = f64x4::from(*y);
                 let dx = xv - f64x4::from(*x);
                 let dy = yv - y;
@@ -266,15 +301,16 @@ impl Blobs {
             let m0 = first_mask(i);
             // SAFETY: 4 contiguous f64.
             let mut mask = unsafe { _mm256_loadu_pd(m0.as_ptr()) };
-            let start = first_group(i);
-            let rows = (self.x[start..].as_chunks::<LANES>().0.iter())
-                .zip(self.y[start..].as_chunks::<LANES>().0)
-                .zip(self.g[start..].as_chunks::<LANES>().0)
-                .zip(self.yg[start..].as_chunks::<LANES>().0)
-                .zip(self.h[start..].as_chunks::<LANES>().0)
-                .zip(self.re[start..].as_chunks_mut::<LANES>().0)
-                .zip(self.im[start..].as_chunks_mut::<LANES>().0);
-            for ((((((x, y), g), yg), h), re), im) in rows {
+            for Group {
+                x,
+                y,
+                g,
+                yg,
+                h,
+                re,
+                im,
+            } in self.row_groups(i)
+            {
                 // SAFETY: each is a reference to 4 contiguous f64 (unaligned
                 // loads and stores).
                 let (x, y, g, yg, h, r, m) = unsafe {
