@@ -23,7 +23,7 @@
 //!
 //! and `f_v = L_b Σ_bilges κ |u_b| u_b c` (`κ`, `c` of
 //! [`crate::vortex_force`]). `R` is real-differentiable (except where a
-//! `u_b` vanishes, where `|u_b| u_b` is still C¹), so [`solve_free`] uses
+//! `u_b` vanishes, where `|u_b| u_b` is still C¹), so [`ResponseModel::solve_free`] uses
 //! Newton's method on the six real unknowns with the analytic Jacobian
 //! (`∂(|u|u)/∂x = |u| + x u/|u|`, `∂(|u|u)/∂y = i|u| + y u/|u|` for
 //! `u = x + iy`), a backtracking line search on `|R|`, starting from the
