@@ -252,24 +252,27 @@
 //! --ignored --nocapture`:
 //!
 //! * **Time step: converges** at 400 steps per cycle and beyond. `A_bar` at
-//!   200 / 400 / 800 / 1600 steps: right angle 4.17 / 4.28 / 4.16 / 4.16
-//!   (changes of 2.7 %, 2.8 %, 0.1 %, each within 1.1 standard errors of the
-//!   difference); flat plate 14.94 / 16.51 / 16.53 / 16.17 (10.5 %, 0.1 %,
-//!   2.2 %). Hence the default of 400 steps.
-//! * **Shedding parameters: do not converge.** At 400 steps (600 cycles),
-//!   `A_bar` changes by up to 8 % for the right angle (release factor 0.5:
-//!   -7.7 %, 40 feeds per cycle: -8.0 %, core factor 2: -5.2 %) and 12 % for
-//!   the flat plate (40 feeds: -12.1 %, core 2: -8.8 %, release 2: -7.4 %),
-//!   several standard errors each. The rules that place and grow the nascent
+//!   400 / 800 / 1600 steps (1000 cycles, 2026-12-15): right angle 4.240 /
+//!   4.257 / 4.257 (+0.4 %, +0.4 %, within the standard error 0.07); flat
+//!   plate 16.58 / 16.35 / 16.47 (-1.4 %, -0.7 %). Hence the default of 400
+//!   steps.
+//! * **Shedding parameters: do not all converge.** At 400 steps (1000
+//!   cycles) the right angle's `A_bar` changes by at most 2.7 % with the
+//!   feeding interval (10-80 per cycle) and the core factor (0.5-2), but by
+//!   -6.1 / +5.7 % with the release factor 0.5 / 2, and that effect does not
+//!   vanish as the time step falls (800 steps -9.2 / +6.5 %, 1600 steps
+//!   -10.3 / +4.7 %); the flat plate moves by up to 9.4 % (core factor 2;
+//!   80 feeds -7.3 %), several standard errors each. (The table is in
+//!   `tests/edge_vortex_convergence.rs`.) The rules that place and grow the nascent
 //!   vortex (release distance, feeding time, core) are a model of the
 //!   unresolved shear layer, and the statistics of the chaotic flow depend on
 //!   them; making the core independent of the time step (tied to the
 //!   feeding distance) made the dependence worse.
 //! * **Periodic state: not reached.** The cycle-to-cycle change of the
-//!   fundamental is 20-200 % (right angle) and 2-60 % (flat plate), not
+//!   fundamental is 10-180 % (right angle) and 1-56 % (flat plate), not
 //!   under 1 %; only long-time statistics are reproducible.
-//! * **Higher harmonics**: 0.09-0.11 of the fundamental for the right angle
-//!   (the paper's "of the order of 10 %"), 0.16-0.22 for the flat plate.
+//! * **Higher harmonics**: 0.09-0.12 of the fundamental for the right angle
+//!   (the paper's "of the order of 10 %"), 0.17-0.22 for the flat plate.
 //!
 //! The 2 % / 1 % criteria are therefore **not met** for the shedding
 //! parameters and the periodic state (ignored tests in
