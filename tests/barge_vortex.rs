@@ -104,7 +104,7 @@ struct Reference {
 
 impl Reference {
     fn new(p: &Parameters, panels: usize) -> Reference {
-        let m = vortex_barge::barge::vortex_load::bilge_morison().unwrap();
+        let m = vortex_barge::barge::vortex_load::bilge_morison();
         let spec = BargeSpec {
             beam: p.beam,
             draft: p.draft,

@@ -116,7 +116,7 @@ fn rao_vortex_edge_panels() {
         row[4]
     };
     let (r384, r_default) = (roll(&["--edge-panels", "384"]), roll(&[]));
-    let mc = vortex_barge::edge_vortex::morison_coefficients(std::f64::consts::FRAC_PI_2).unwrap();
+    let mc = vortex_barge::edge_vortex::bilge_coefficients();
     let spec = BargeSpec {
         beam: 1.0,
         draft: 0.1,

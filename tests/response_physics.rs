@@ -1,17 +1,17 @@
 //! Frequency-domain response with vortex forces (DBG88 eqs. 44-45, figures
 //! 7-12): the Must-show trends on the default barge (B 1 m, T 0.1 m,
 //! L 3.25 m, KG 0.3 m, k 0.4 m), with the Morison coefficients of the edge
-//! solver (`morison_coefficients(pi/2)`, computed, not hard-coded).
+//! solver (the stored 1000-cycle bilge table, `edge_vortex::bilge`, which
+//! `tests/edge_bilge_table.rs` recomputes).
 
 use num_complex::Complex64 as C64;
-use std::f64::consts::FRAC_PI_2;
 use vortex_barge::edge_velocity::DEFAULT_EDGE_PANELS;
-use vortex_barge::edge_vortex::morison_coefficients;
+use vortex_barge::edge_vortex::bilge_coefficients;
 use vortex_barge::response::*;
 use vortex_barge::vortex_force::MorisonInput;
 
 fn model() -> ResponseModel {
-    let mc = morison_coefficients(FRAC_PI_2).unwrap();
+    let mc = bilge_coefficients();
     let spec = BargeSpec {
         beam: 1.0,
         draft: 0.1,

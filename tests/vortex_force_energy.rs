@@ -1,7 +1,7 @@
 //! Vortex force on the barge (DBG88 eqs. 37-43): signs, energy, first harmonic.
 
 use num_complex::Complex64 as C64;
-use std::f64::consts::{FRAC_PI_2, PI};
+use std::f64::consts::PI;
 use std::sync::OnceLock;
 use vortex_barge::conformal::rigid_lid::RigidLid;
 use vortex_barge::conformal::ConformalMap;
@@ -121,9 +121,7 @@ fn vortex_forces_remove_energy_rigid_lid_identity() {
 fn edge_solver_coefficients() -> MorisonInput {
     static C: OnceLock<MorisonInput> = OnceLock::new();
     *C.get_or_init(|| {
-        MorisonInput::from_coefficients(
-            &vortex_barge::edge_vortex::morison_coefficients(FRAC_PI_2).unwrap(),
-        )
+        MorisonInput::from_coefficients(&vortex_barge::edge_vortex::bilge_coefficients())
     })
 }
 

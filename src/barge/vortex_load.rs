@@ -61,7 +61,7 @@ use std::f64::consts::PI;
 
 use super::{BargeError, Parameters, SeaState, VortexModel};
 use crate::edge_flow::{EdgeFlowModel, EdgeFlowTable};
-use crate::edge_vortex::{morison_coefficients, EdgeParams, EdgeVortex, MorisonCoefficients};
+use crate::edge_vortex::{EdgeParams, EdgeVortex, MorisonCoefficients};
 
 /// Least number of internal steps per reference period in the discrete
 /// vortex mode.
@@ -85,14 +85,10 @@ use crate::edge_vortex::{morison_coefficients, EdgeParams, EdgeVortex, MorisonCo
 pub const EDGE_STEPS_PER_PERIOD: f64 = 600.0;
 
 /// `A_bar`, `B_bar` of the right-angled edge: a universal pair (the KC
-/// exponent is 0 for the bilge), computed once per process.
-pub fn bilge_morison() -> Result<MorisonCoefficients, BargeError> {
-    use std::sync::OnceLock;
-    static CACHE: OnceLock<Result<MorisonCoefficients, String>> = OnceLock::new();
-    CACHE
-        .get_or_init(|| morison_coefficients(0.5 * PI).map_err(|e| e.to_string()))
-        .clone()
-        .map_err(|e| BargeError::Numerical(format!("edge vortex coefficients: {e}")))
+/// exponent is 0 for the bilge), the stored 1000-cycle table
+/// ([`crate::edge_vortex::bilge`]).
+pub fn bilge_morison() -> MorisonCoefficients {
+    crate::edge_vortex::bilge_coefficients()
 }
 
 /// The frequency-independent part of the vortex model of one barge: the
@@ -172,7 +168,7 @@ impl VortexLoad {
             half_rho_l: 0.5 * p.rho * t.length_scale,
             length_scale: t.length_scale,
             projection: t.projection.map(|c| c.map(|v| v * p.length)),
-            morison: bilge_morison()?,
+            morison: bilge_morison(),
             omega_ref,
             live: None,
         }))

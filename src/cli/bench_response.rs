@@ -12,12 +12,11 @@
 //!   the same sweep on one thread (`..._single_thread`);
 //! - `..._before`: the previous implementation's configuration (one
 //!   [`ResponseModel::frequency`] after the other on one thread, 384 panels);
-//! - `rao_sweep_with_vortex_60_frequencies_including_edge_coefficients`:
-//!   the whole computation of the `rao --vortex on` command
-//!   ([`crate::cli::rao::vortex_rao_sweep`]: the edge solver's run for `A_bar`,
-//!   `B_bar`, frequency- and barge-independent, concurrent with the section
-//!   solves), without printing and plotting;
-//! - `rao_sweep_morison_coefficients`: that edge solver run alone.
+//! - `rao_sweep_with_vortex_60_frequencies_end_to_end`: the whole
+//!   computation of the `rao --vortex on` command
+//!   ([`crate::cli::rao::vortex_rao_sweep`]), without printing and plotting
+//!   (`A_bar`, `B_bar` are the stored table of [`crate::edge_vortex::bilge`];
+//!   `bench edge` times the edge solver's own run).
 //!
 //! The figures are wall-clock times: on a machine shared with other jobs
 //! they are upper bounds (the parallel part gains nothing without free
@@ -102,11 +101,7 @@ pub fn run(edge_panels: Option<usize>) -> CliResult {
         Some(n) => n,
         None => response_panels(&default_spec(0)).map_err(|e| err(&e))?,
     };
-    let t0 = Instant::now();
-    let mc = crate::edge_vortex::morison_coefficients(std::f64::consts::FRAC_PI_2)
-        .map_err(|e| err(&e))?;
-    let t_morison = t0.elapsed().as_secs_f64();
-    let morison = MorisonInput::from_coefficients(&mc);
+    let morison = MorisonInput::from_coefficients(&crate::edge_vortex::bilge_coefficients());
     let spec = default_spec(panels);
     let omegas = sweep_frequencies(&spec);
     let (mut build, mut solves, mut newton, mut total) = (vec![], vec![], vec![], vec![]);
@@ -160,18 +155,11 @@ pub fn run(edge_panels: Option<usize>) -> CliResult {
     println!("{name}_newton,{:.4},s", median(newton));
     println!("{name}_single_thread,{:.3},s", median(serial));
     println!("{name}_before,{:.3},s", median(before));
-    println!(
-        "{name}_including_edge_coefficients,{:.3},s",
-        median(end_to_end)
-    );
-    println!("rao_sweep_morison_coefficients,{t_morison:.3},s");
+    println!("{name}_end_to_end,{:.3},s", median(end_to_end));
     if !cpu_sweep.is_empty() {
         println!("{name}_cpu,{:.2},s", median(cpu_sweep));
         println!("{name}_before_cpu,{:.2},s", median(cpu_before));
-        println!(
-            "{name}_including_edge_coefficients_cpu,{:.2},s",
-            median(cpu_end_to_end)
-        );
+        println!("{name}_end_to_end_cpu,{:.2},s", median(cpu_end_to_end));
     }
     Ok(())
 }

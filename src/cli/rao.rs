@@ -277,44 +277,29 @@ impl BargeArgs {
     /// coefficients of the edge solver for the right-angled bilge).
     pub fn response_model(&self) -> Result<ResponseModel, CliError> {
         let spec = self.response_spec_default()?;
-        ResponseModel::new(spec, edge_solver_morison()?).map_err(|e| CliError::new(e.to_string()))
+        ResponseModel::new(spec, edge_solver_morison()).map_err(|e| CliError::new(e.to_string()))
     }
 }
 
-/// `Ā`, `B̄` of the edge solver for the right-angled bilge.
-fn edge_solver_morison() -> Result<MorisonInput, CliError> {
-    let mc = crate::edge_vortex::morison_coefficients(std::f64::consts::FRAC_PI_2)
-        .map_err(|e| CliError::new(format!("edge vortex coefficients: {e}")))?;
-    Ok(MorisonInput::from_coefficients(&mc))
+/// `Ā`, `B̄` of the edge solver for the right-angled bilge (the stored
+/// 1000-cycle table, [`crate::edge_vortex::bilge`]).
+fn edge_solver_morison() -> MorisonInput {
+    MorisonInput::from_coefficients(&crate::edge_vortex::bilge_coefficients())
 }
 
 /// The computation of `rao --vortex on`: the free response with vortex
 /// forces in waves of amplitude `a` at each of `omegas`, for the barge
-/// `spec`. The edge solver's run for `Ā`, `B̄` (frequency- and
-/// barge-independent) runs on its own thread while the section solves
-/// ([`ResponseModel::frequencies`], shared between the cores) proceed;
-/// the Newton solves of eq. (45) follow.
+/// `spec`: the section solves ([`ResponseModel::frequencies`], shared
+/// between the cores), then the Newton solves of eq. (45), with the bilge's
+/// stored `Ā`, `B̄`.
 pub fn vortex_rao_sweep(
     spec: BargeSpec,
     omegas: &[f64],
     a: f64,
 ) -> Result<(ResponseModel, Vec<FreeResponse>), CliError> {
     let err = |e: ResponseError| CliError::new(e.to_string());
-    let (model, data, morison) = std::thread::scope(|sc| {
-        let coefficients = sc.spawn(edge_solver_morison);
-        let no_vortex = MorisonInput {
-            a_bar: 0.0,
-            b_bar: 0.0,
-        };
-        let solved =
-            ResponseModel::new(spec, no_vortex).and_then(|m| m.frequencies(omegas).map(|d| (m, d)));
-        let morison = coefficients
-            .join()
-            .unwrap_or_else(|_| Err(CliError::new("edge vortex coefficients: worker panicked")));
-        solved.map(|(m, d)| (m, d, morison))
-    })
-    .map_err(err)?;
-    let model = model.with_morison(morison?).map_err(err)?;
+    let model = ResponseModel::new(spec, edge_solver_morison()).map_err(err)?;
+    let data = model.frequencies(omegas).map_err(err)?;
     let responses = data
         .iter()
         .map(|d| {

@@ -241,8 +241,9 @@
 //! ([`OscillatorySolution::a_bar_std_error`], from the median absolute
 //! deviation of the per-cycle values); `Psi(theta)` is the median over
 //! cycles at each phase. With the defaults (50 cycles of 400 steps) the
-//! standard error is about 7 % of `A_bar` for the right angle and 1-2 % for
-//! the flat plate.
+//! standard error is about 14 % of `A_bar` for the right angle and 1-2 % for
+//! the flat plate; the barge uses the right angle's 1000-cycle medians,
+//! stored in [`bilge`] (standard error 1.7 %).
 //!
 //! # Convergence: what converges and what does not (measured)
 //!
@@ -283,10 +284,12 @@
 
 use std::fmt;
 
+pub mod bilge;
 mod induction;
 pub mod periodic;
 pub mod solver;
 
+pub use bilge::{bilge_coefficients, bilge_run, BilgeCoefficients, BILGE};
 pub use periodic::{
     kc_exponent, morison_coefficients, Fourier, MorisonCoefficients, OscillatoryRun,
     OscillatorySolution,
