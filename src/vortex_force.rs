@@ -21,8 +21,10 @@
 //! F_v(θ) = ½ ρ Û² L Ψ(θ),   Ψ ≈ Ā sin θ |sin θ| + π² B̄ cos θ,          (39)
 //! ```
 //!
-//! `L = a_l l` (eq. 25), `Ā`, `B̄` from [`crate::edge_vortex::morison_coefficients`]
-//! (passed in as [`MorisonInput`], never hard-coded here). `F_v` is the
+//! `L = a_l l` (eq. 25), `Ā`, `B̄` from the edge solver (for the bilge its
+//! stored 1000-cycle table [`crate::edge_vortex::bilge_coefficients`]; any
+//! angle: [`crate::edge_vortex::morison_coefficients`]), passed in as
+//! [`MorisonInput`], never hard-coded here. `F_v` is the
 //! force on the wall along `+ξ_loc`, the direction of `U`: `Ā > 0` is a drag
 //! on the body along the relative flow.
 //!
@@ -89,7 +91,8 @@ impl fmt::Display for VortexForceError {
 impl std::error::Error for VortexForceError {}
 
 /// The Morison coefficients of eq. (39) for the bilge (from
-/// [`crate::edge_vortex::morison_coefficients`] with `δ = π/2`).
+/// [`crate::edge_vortex::bilge_coefficients`], the edge solver's stored
+/// 1000-cycle run for `δ = π/2`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MorisonInput {
     /// Drag-like `Ā` (dissipative, `> 0`).

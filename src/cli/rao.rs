@@ -18,8 +18,8 @@
 //! [`crate::response::response_panels`]), about `G`, the frequencies
 //! shared between the cores by
 //! [`crate::response::ResponseModel::frequencies`]), with the Morison
-//! coefficients computed by the edge solver at start-up (concurrently with
-//! the section solves, [`vortex_rao_sweep`]); the
+//! coefficients of the bilge's stored 1000-cycle edge-solver table
+//! ([`crate::edge_vortex::bilge`], [`vortex_rao_sweep`]); the
 //! RAO is the amplitude per unit wave amplitude. Extra columns:
 //! `iterations,residual` (Newton, relative residual) and the potential-flow
 //! roll RAO of the same solve `roll_rao_linear`. Default range:
