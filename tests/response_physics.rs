@@ -183,7 +183,7 @@ fn vortex_to_exciting(m: &ResponseModel, d: &FrequencyData, r: &FreeResponse) ->
 /// Measured on the default barge (`ω_n` = 4.365 rad/s about G): the band
 /// is `ω` <= 3.255, 3.029, 2.689, 2.463 rad/s (0.746, 0.694, 0.616, 0.564
 /// `ω_n`) at 5, 10, 20, 40 mm, and the largest difference inside it is
-/// 0.26 % (sway at 5 mm, `ω` = 3.255 rad/s), well inside the 2 %.
+/// 0.31 % (sway at 5 mm, `ω` = 3.255 rad/s), well inside the 2 %.
 ///
 /// **Finding: above resonance the curves do not agree**, because the wave's
 /// own edge flow `u_BD` (|u_BD| = 7.1-8.3 per metre of wave amplitude at
@@ -195,27 +195,27 @@ fn vortex_to_exciting(m: &ResponseModel, d: &FrequencyData, r: &FreeResponse) ->
 ///
 /// ```text
 /// band (ω/ω_n)  a (mm)   roll    sway   heave | roll with u_BD = 0
-/// < 0.8            5      0.3 %   0.6 %  0.3 % |  3.5 %
-/// < 0.8           10      0.8 %   1.1 %  0.5 % |  7.0 %
-/// < 0.8           20      2.6 %   1.6 %  1.0 % | 12.6 %
-/// < 0.8           40      7.9 %   1.1 %  2.0 % | 17.9 %
-/// >= 1.25          5      7.7 %   2.1 %  4.0 % |  7.5 %
-/// >= 1.25         10     13.0 %   5.6 %  7.6 % | 14.6 %
-/// >= 1.25         20     18.6 %  13.1 % 13.5 % | 26.3 %
-/// >= 1.25         40     51.4 %  23.7 % 21.0 % | 40.3 %
+/// < 0.8            5      0.1 %   0.7 %  0.3 % |  2.7 %
+/// < 0.8           10      0.5 %   1.3 %  0.5 % |  5.4 %
+/// < 0.8           20      2.0 %   1.9 %  1.0 % |  9.8 %
+/// < 0.8           40      7.4 %   1.4 %  1.9 % | 13.3 %
+/// >= 1.25          5      9.4 %   2.7 %  4.4 % |  8.2 %
+/// >= 1.25         10     15.8 %   6.6 %  8.1 % | 15.6 %
+/// >= 1.25         20     22.6 %  14.3 % 14.1 % | 27.3 %
+/// >= 1.25         40     47.8 %  24.4 % 21.8 % | 40.6 %
 /// ```
 ///
-/// (the `< 0.8` band's largest differences are at its top, on the
+/// (stored bilge coefficients `A_bar` 4.240, `B_bar` 0.052; the `< 0.8` band's largest differences are at its top, on the
 /// resonance flank, outside the `ε` band). Above resonance the roll with
 /// vortex forces is first below the potential-flow roll and, from about
-/// 1.45 `ω_n` (20, 40 mm), 1.55 (10 mm), 1.65 (5 mm), above it: the vortex force
+/// 1.45 `ω_n` (40 mm), 1.50 (20 mm), 1.60 (10 mm; 5 mm: not below 1.76, the top
+/// of the `rao` range), above it: the vortex force
 /// driven by `u_BD` excites roll there. Omitting the diffraction edge flow
 /// (`u_BD = 0`, a hypothesis for why the paper saw agreement) does **not**
 /// reproduce the statement: below resonance it makes the agreement worse
-/// (up to 17.9 % at 40 mm; +7.5 % at 0.25 `ω_n`, where with `u_BD` the
-/// difference is 0.0 %, because the barge then rolls through still water
-/// instead of following the wave's flow), and above resonance the roll is
-/// 1-40 % below the potential-flow value.
+/// (up to 13.3 % at 40 mm, because the barge then rolls through still water
+/// instead of following the wave's flow), and above resonance the roll
+/// stays up to 41 % below the potential-flow value.
 #[test]
 fn off_resonance_agreement_where_the_vortex_force_is_small() {
     let m = model();
