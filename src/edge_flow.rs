@@ -123,7 +123,7 @@ use serde::{Deserialize, Serialize};
 use std::fmt;
 
 use crate::vector_fit::{
-    basis, basis_row, least_squares, n_unknowns, pole_change, relocated_poles,
+    basis, basis_row, least_squares, n_unknowns, pole_change, relocated_poles, starting_poles,
 };
 
 type C64 = Complex64;
@@ -515,30 +515,6 @@ fn residues(poles: &[Pole], d: &ModeData) -> Result<[Vec<f64>; 2], EdgeFlowError
             .collect();
     }
     Ok(out)
-}
-
-fn starting_poles(n: usize, w_lo: f64, w_hi: f64) -> Vec<Pole> {
-    let pairs = n / 2;
-    let log_spaced = |m: usize| {
-        if pairs == 1 {
-            (w_lo * w_hi).sqrt()
-        } else {
-            w_lo * (w_hi / w_lo).powf(m as f64 / (pairs - 1) as f64)
-        }
-    };
-    let mut poles: Vec<Pole> = (0..pairs)
-        .map(|m| {
-            let beta = log_spaced(m);
-            Pole::Pair {
-                sigma: -beta / 100.0,
-                beta,
-            }
-        })
-        .collect();
-    if n % 2 == 1 {
-        poles.push(Pole::Real(-(w_lo * w_hi).sqrt()));
-    }
-    poles
 }
 
 /// `G(s)` of one bilge from poles and real residue coefficients.

@@ -268,3 +268,31 @@ mod tests {
         assert!((&a * &y - b).norm() < 1e-12);
     }
 }
+
+/// Starting poles with `n` unknowns per element: `n / 2` complex pairs with
+/// imaginary parts spaced logarithmically over `[w_lo, w_hi]` and real parts
+/// `-beta / 100` (Gustavsen & Semlyen 1999), plus a real pole at the
+/// geometric mean for odd `n`.
+pub fn starting_poles(n: usize, w_lo: f64, w_hi: f64) -> Vec<Pole> {
+    let log_spaced = |m: usize, count: usize| {
+        if count == 1 {
+            (w_lo * w_hi).sqrt()
+        } else {
+            w_lo * (w_hi / w_lo).powf(m as f64 / (count - 1) as f64)
+        }
+    };
+    let pairs = n / 2;
+    let mut poles: Vec<Pole> = (0..pairs)
+        .map(|m| {
+            let beta = log_spaced(m, pairs);
+            Pole::Pair {
+                sigma: -beta / 100.0,
+                beta,
+            }
+        })
+        .collect();
+    if n % 2 == 1 {
+        poles.push(Pole::Real(-(w_lo * w_hi).sqrt()));
+    }
+    poles
+}

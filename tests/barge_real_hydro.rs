@@ -8,6 +8,9 @@
 //! Run with `cargo test --release --test barge_real_hydro -- --nocapture`
 //! for the measured numbers.
 
+mod barge_common;
+
+use barge_common::harmonic_fit;
 use num_complex::Complex64;
 use vortex_barge::barge::{rao, Barge, Inputs, Parameters, SeaState};
 use vortex_barge::cummins::kernel::ogilvie;
@@ -26,21 +29,6 @@ fn cases() -> [(&'static str, Parameters); 3] {
         ("B/T = 2", barge(2.0)),
         ("B/T = 20", barge(20.0)),
     ]
-}
-
-/// Least-squares fit of `c0 + c1 t + p cos(w t) + q sin(w t)` (the linear
-/// term detrends the free sway drift); returns `p + i q`
-/// (`x = Re{(p + i q) e^{-i w t}}`).
-fn harmonic_fit(t: &[f64], x: &[f64], w: f64) -> Complex64 {
-    let a = nalgebra::DMatrix::from_fn(t.len(), 4, |i, j| match j {
-        0 => 1.0,
-        1 => t[i],
-        2 => (w * t[i]).cos(),
-        _ => (w * t[i]).sin(),
-    });
-    let b = nalgebra::DVector::from_column_slice(x);
-    let sol = a.svd(true, true).solve(&b, 1e-14).unwrap();
-    Complex64::new(sol[2], sol[3])
 }
 
 /// Barge::new succeeds for the three barges; the fit error (relative to the

@@ -3,7 +3,7 @@
 
 mod barge_common;
 
-use barge_common::Synthetic;
+use barge_common::{harmonic_fit, Synthetic};
 use vortex_barge::barge::{rao, Barge, BargeError, Inputs, Parameters, SeaState};
 
 fn params_regular(w: f64, a: f64) -> Parameters {
@@ -15,19 +15,6 @@ fn params_regular(w: f64, a: f64) -> Parameters {
         wave_ramp_time: 10.0,
         ..Parameters::default()
     }
-}
-
-/// Least-squares fit of `c0 + c1 t + p cos(w t) + q sin(w t)`; returns the
-/// complex amplitude `p + i q` (so `x = Re{(p + i q) e^{-i w t}}`).
-fn harmonic_fit(t: &[f64], x: &[f64], w: f64) -> num_complex::Complex64 {
-    let rows: Vec<[f64; 4]> = t
-        .iter()
-        .map(|&t| [1.0, t, (w * t).cos(), (w * t).sin()])
-        .collect();
-    let a = nalgebra::DMatrix::from_fn(t.len(), 4, |i, j| rows[i][j]);
-    let b = nalgebra::DVector::from_column_slice(x);
-    let sol = a.svd(true, true).solve(&b, 1e-14).unwrap();
-    num_complex::Complex64::new(sol[2], sol[3])
 }
 
 /// Steady-state sway, heave and roll amplitudes (and phases) in regular waves

@@ -12,25 +12,14 @@
 //! Run with `cargo test --release --test barge_vortex -- --nocapture` for
 //! the numbers.
 
+mod barge_common;
+
+use barge_common::harmonic_fit;
 use num_complex::Complex64;
 use vortex_barge::barge::{Barge, Inputs, Parameters, VortexModel};
 use vortex_barge::edge_velocity::DEFAULT_EDGE_PANELS;
-use vortex_barge::response::{BargeSpec, FrequencyData, ResponseModel};
+use vortex_barge::response::{FrequencyData, ResponseModel};
 use vortex_barge::vortex_force::MorisonInput;
-
-/// Least-squares fit of `c0 + c1 t + p cos(w t) + q sin(w t)`; returns
-/// `p + i q` (`x = Re{(p + i q) e^{-i w t}}`).
-fn harmonic_fit(t: &[f64], x: &[f64], w: f64) -> Complex64 {
-    let a = nalgebra::DMatrix::from_fn(t.len(), 4, |i, j| match j {
-        0 => 1.0,
-        1 => t[i],
-        2 => (w * t[i]).cos(),
-        _ => (w * t[i]).sin(),
-    });
-    let b = nalgebra::DVector::from_column_slice(x);
-    let sol = a.svd(true, true).solve(&b, 1e-14).unwrap();
-    Complex64::new(sol[2], sol[3])
-}
 
 /// Frequencies around the roll resonance of the default barge (RAO peak
 /// 4.32-4.37 rad/s without, about 4.1 with vortex forces).
@@ -104,17 +93,8 @@ struct Reference {
 
 impl Reference {
     fn new(p: &Parameters, panels: usize) -> Reference {
-        let m = vortex_barge::barge::vortex_load::bilge_morison();
-        let spec = BargeSpec {
-            beam: p.beam,
-            draft: p.draft,
-            length: p.length,
-            kg: p.kg,
-            roll_gyradius: p.roll_gyradius,
-            rho: p.rho,
-            g: p.g,
-            panels,
-        };
+        let m = vortex_barge::edge_vortex::bilge_coefficients();
+        let spec = p.response_spec(panels);
         Reference {
             model: ResponseModel::new(spec, MorisonInput::from_coefficients(&m)).unwrap(),
         }

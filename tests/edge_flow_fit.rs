@@ -13,16 +13,7 @@ use vortex_barge::vortex_force::MorisonInput;
 type C64 = num_complex::Complex64;
 
 fn spec_of(p: &Parameters, panels: usize) -> BargeSpec {
-    BargeSpec {
-        beam: p.beam,
-        draft: p.draft,
-        length: p.length,
-        kg: p.kg,
-        roll_gyradius: p.roll_gyradius,
-        rho: p.rho,
-        g: p.g,
-        panels,
-    }
+    p.response_spec(panels)
 }
 
 /// The FMU's table is the frequency-domain response's own solve: at a

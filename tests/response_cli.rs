@@ -100,7 +100,7 @@ fn bad_arguments_fail_with_one_line() {
 /// from it by less than 0.5 %.
 #[test]
 fn rao_vortex_edge_panels() {
-    use vortex_barge::response::{BargeSpec, ResponseModel};
+    use vortex_barge::response::ResponseModel;
     let roll = |extra: &[&str]| -> f64 {
         let mut args = vec!["rao", "--vortex", "on", "--omega", "4.2", "--plot", "none"];
         args.extend_from_slice(extra);
@@ -117,16 +117,7 @@ fn rao_vortex_edge_panels() {
     };
     let (r384, r_default) = (roll(&["--edge-panels", "384"]), roll(&[]));
     let mc = vortex_barge::edge_vortex::bilge_coefficients();
-    let spec = BargeSpec {
-        beam: 1.0,
-        draft: 0.1,
-        length: 3.25,
-        kg: 0.3,
-        roll_gyradius: 0.4,
-        rho: 1025.0,
-        g: 9.81,
-        panels: 384,
-    };
+    let spec = vortex_barge::barge::Parameters::default().response_spec(384);
     let m = ResponseModel::new(
         spec,
         vortex_barge::vortex_force::MorisonInput::from_coefficients(&mc),

@@ -12,16 +12,8 @@ use vortex_barge::vortex_force::MorisonInput;
 
 fn model() -> ResponseModel {
     let mc = bilge_coefficients();
-    let spec = BargeSpec {
-        beam: 1.0,
-        draft: 0.1,
-        length: 3.25,
-        kg: 0.3,
-        roll_gyradius: 0.4,
-        rho: 1025.0,
-        g: 9.81,
-        panels: DEFAULT_EDGE_PANELS,
-    };
+    // The default barge (B 1 m, T 0.1 m, L 3.25 m, KG 0.3 m, k 0.4 m).
+    let spec = vortex_barge::barge::Parameters::default().response_spec(DEFAULT_EDGE_PANELS);
     ResponseModel::new(spec, MorisonInput::from_coefficients(&mc)).unwrap()
 }
 

@@ -6,7 +6,7 @@ use std::sync::OnceLock;
 use vortex_barge::conformal::rigid_lid::RigidLid;
 use vortex_barge::conformal::ConformalMap;
 use vortex_barge::conventions::{Bilge, Dof};
-use vortex_barge::response::{BargeSpec, ResponseModel};
+use vortex_barge::response::ResponseModel;
 use vortex_barge::vortex_force::*;
 
 /// Small deterministic generator (xorshift) for the property tests.
@@ -127,16 +127,11 @@ fn edge_solver_coefficients() -> MorisonInput {
 
 /// A barge of beam 1 m, the given draught, L 3.25 m, KG 0.3 m, k 0.4 m.
 fn barge(draft: f64) -> ResponseModel {
-    let spec = BargeSpec {
-        beam: 1.0,
+    let p = vortex_barge::barge::Parameters {
         draft,
-        length: 3.25,
-        kg: 0.3,
-        roll_gyradius: 0.4,
-        rho: 1025.0,
-        g: 9.81,
-        panels: vortex_barge::edge_velocity::DEFAULT_EDGE_PANELS,
+        ..Default::default()
     };
+    let spec = p.response_spec(vortex_barge::edge_velocity::DEFAULT_EDGE_PANELS);
     ResponseModel::new(spec, edge_solver_coefficients()).unwrap()
 }
 

@@ -52,6 +52,23 @@ fn hydro_error(e: HydroError) -> BargeError {
     BargeError::Numerical(format!("section hydrodynamics: {e}"))
 }
 
+/// The rectangular section of `p` with `panels` hull panels and its
+/// hydrodynamic solver about the height of `G` (`y_G = KG - T` from the
+/// still waterline).
+fn section_about_g(p: &Parameters, panels: usize) -> Result<(Section, SectionHydro), BargeError> {
+    let section = Section::rectangle(p.beam, p.draft, panels).map_err(|e| hydro_error(e.into()))?;
+    let solver = SectionHydro::new(
+        &section,
+        HydroParams {
+            rho: p.rho,
+            g: p.g,
+            ref_y: p.kg - p.draft,
+        },
+    )
+    .map_err(hydro_error)?;
+    Ok((section, solver))
+}
+
 /// The coefficients of the barge described by `p`, about `G`.
 pub fn coefficients_for(p: &Parameters) -> Result<Coefficients, BargeError> {
     let panels = usize::try_from(p.n_panels).map_err(|_| BargeError::InvalidParameter {
@@ -59,17 +76,7 @@ pub fn coefficients_for(p: &Parameters) -> Result<Coefficients, BargeError> {
         value: p.n_panels.to_string(),
         rule: "must be a positive count",
     })?;
-    let section = Section::rectangle(p.beam, p.draft, panels).map_err(|e| hydro_error(e.into()))?;
-    let y_g = p.kg - p.draft;
-    let solver = SectionHydro::new(
-        &section,
-        HydroParams {
-            rho: p.rho,
-            g: p.g,
-            ref_y: y_g,
-        },
-    )
-    .map_err(hydro_error)?;
+    let (section, solver) = section_about_g(p, panels)?;
     let omegas = table_frequencies(p)?;
     let table = solver.table(&omegas, false).map_err(hydro_error)?;
     let l = p.length;
@@ -159,6 +166,23 @@ pub fn edge_flow_panels(p: &Parameters) -> Result<usize, BargeError> {
         .map_err(|e| BargeError::Numerical(format!("edge-velocity panels: {e}")))
 }
 
+impl Parameters {
+    /// The same barge for the frequency-domain response solver
+    /// ([`crate::response::ResponseModel`]), with `panels` hull panels.
+    pub fn response_spec(&self, panels: usize) -> crate::response::BargeSpec {
+        crate::response::BargeSpec {
+            beam: self.beam,
+            draft: self.draft,
+            length: self.length,
+            kg: self.kg,
+            roll_gyradius: self.roll_gyradius,
+            rho: self.rho,
+            g: self.g,
+            panels,
+        }
+    }
+}
+
 /// The edge-velocity transfer table of the barge `p` about `G`
 /// ([`crate::edge_flow::EdgeFlowTable`]) at [`table_frequencies`], with
 /// [`edge_flow_panels`] hull panels (independent of `p.n_panels`, which
@@ -227,17 +251,8 @@ pub fn edge_flow_solve(
     use crate::vortex_force::{MorisonInput, VortexForceModel};
     let num = |what: &str, e: &dyn std::fmt::Display| BargeError::Numerical(format!("{what}: {e}"));
     positive_geometry(p)?;
-    let section = Section::rectangle(p.beam, p.draft, panels).map_err(|e| hydro_error(e.into()))?;
+    let (section, solver) = section_about_g(p, panels)?;
     let y_g = p.kg - p.draft;
-    let solver = SectionHydro::new(
-        &section,
-        HydroParams {
-            rho: p.rho,
-            g: p.g,
-            ref_y: y_g,
-        },
-    )
-    .map_err(hydro_error)?;
     let map = ConformalMap::new(p.beam, p.draft).map_err(|e| num("conformal map", &e))?;
     let edges = EdgeVelocityTable::for_section(&map, &section, y_g, window)
         .map_err(|e| num("edge-velocity fit", &e))?;

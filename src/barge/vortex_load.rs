@@ -84,13 +84,6 @@ use crate::edge_vortex::{EdgeParams, EdgeVortex, MorisonCoefficients};
 /// 600 on, with a hint of a low bias at 400. 600 is used.
 pub const EDGE_STEPS_PER_PERIOD: f64 = 600.0;
 
-/// `A_bar`, `B_bar` of the right-angled edge: a universal pair (the KC
-/// exponent is 0 for the bilge), the stored 1000-cycle table
-/// ([`crate::edge_vortex::bilge`]).
-pub fn bilge_morison() -> MorisonCoefficients {
-    crate::edge_vortex::bilge_coefficients()
-}
-
 /// The frequency-independent part of the vortex model of one barge: the
 /// fitted edge-flow state space and the projection, with the table it was
 /// fitted to (the diffraction edge flow is interpolated in it).
@@ -168,7 +161,9 @@ impl VortexLoad {
             half_rho_l: 0.5 * p.rho * t.length_scale,
             length_scale: t.length_scale,
             projection: t.projection.map(|c| c.map(|v| v * p.length)),
-            morison: bilge_morison(),
+            // A universal pair for the right-angled bilge (KC exponent 0):
+            // the stored 1000-cycle table.
+            morison: crate::edge_vortex::bilge_coefficients(),
             omega_ref,
             live: None,
         }))

@@ -46,16 +46,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 /// The default barge of the response commands at `panels` hull panels.
 pub fn default_spec(panels: usize) -> BargeSpec {
-    BargeSpec {
-        beam: 1.0,
-        draft: 0.1,
-        length: 3.25,
-        kg: 0.3,
-        roll_gyradius: 0.4,
-        rho: 1025.0,
-        g: 9.81,
-        panels,
-    }
+    crate::barge::Parameters::default().response_spec(panels)
 }
 
 /// The sweep's frequencies: `w^2 B/(2g)` from 0.05 to 3, equally spaced in `w`

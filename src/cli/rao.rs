@@ -251,17 +251,7 @@ impl BargeArgs {
     /// The barge of these arguments for the response solver, with `panels`
     /// hull panels.
     pub fn response_spec(&self, panels: usize) -> Result<BargeSpec, CliError> {
-        let p = self.parameters()?;
-        Ok(BargeSpec {
-            beam: p.beam,
-            draft: p.draft,
-            length: p.length,
-            kg: p.kg,
-            roll_gyradius: p.roll_gyradius,
-            rho: p.rho,
-            g: p.g,
-            panels,
-        })
+        Ok(self.parameters()?.response_spec(panels))
     }
 
     /// The barge of these arguments for the response solver, with the

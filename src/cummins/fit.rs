@@ -90,7 +90,9 @@ use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
 use super::{check_omega, CumminsError};
-use crate::vector_fit::{basis_row, least_squares, n_unknowns, pole_change, relocated_poles};
+use crate::vector_fit::{
+    basis_row, least_squares, n_unknowns, pole_change, relocated_poles, starting_poles,
+};
 
 /// Vector-fitting pole relocations per order.
 const ITERATIONS: usize = 30;
@@ -341,39 +343,6 @@ fn residues(
         .collect())
 }
 
-/// Starting poles with `n` unknowns per element: `n / 2` complex pairs with
-/// imaginary parts spaced logarithmically over `[w_lo, w_hi]` and real parts
-/// `-beta / 100` (Gustavsen & Semlyen 1999), plus a real pole at the
-/// geometric mean for odd `n` (`real = false`); or `n` real poles spaced
-/// logarithmically over `[w_lo, w_hi]` (`real = true`), which suits smooth,
-/// non-resonant data such as the logarithmic low-frequency heave added mass.
-fn starting_poles(n: usize, w_lo: f64, w_hi: f64, real: bool) -> Vec<Pole> {
-    let log_spaced = |m: usize, count: usize| {
-        if count == 1 {
-            (w_lo * w_hi).sqrt()
-        } else {
-            w_lo * (w_hi / w_lo).powf(m as f64 / (count - 1) as f64)
-        }
-    };
-    if real {
-        return (0..n).map(|m| Pole::Real(-log_spaced(m, n))).collect();
-    }
-    let pairs = n / 2;
-    let mut poles: Vec<Pole> = (0..pairs)
-        .map(|m| {
-            let beta = log_spaced(m, pairs);
-            Pole::Pair {
-                sigma: -beta / 100.0,
-                beta,
-            }
-        })
-        .collect();
-    if n % 2 == 1 {
-        poles.push(Pole::Real(-(w_lo * w_hi).sqrt()));
-    }
-    poles
-}
-
 impl RadiationModel {
     /// A model with no radiation memory (no states).
     pub fn none() -> RadiationModel {
@@ -515,7 +484,7 @@ impl RadiationModel {
                     }
                 }
                 {
-                    let mut poles = starting_poles(n, w_lo, w_hi, false);
+                    let mut poles = starting_poles(n, w_lo, w_hi);
                     let mut ok = true;
                     for _ in 0..ITERATIONS {
                         match relocate(&poles, omega, &gd, POLE_LIMIT * w_hi) {

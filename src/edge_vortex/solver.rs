@@ -465,36 +465,7 @@ impl EdgeVortex {
         let (gamma_shed, annihilated) = self.shed(dt);
         let i_before = self.sum_gamma_eta - annihilated;
         self.convect(dt, self.u, u_next);
-        // A vortex that crossed the wall, or came back to the edge closer
-        // than half its release distance, is absorbed there: it contributes
-        // nothing to the impulse at the end of the step.
-        let i_after: f64 = self
-            .vortices
-            .iter()
-            .map(|v| {
-                if absorbed(v, self.params.core_factor) {
-                    0.0
-                } else {
-                    v.gamma * v.position.im
-                }
-            })
-            .sum();
-        if !i_after.is_finite() {
-            return Err(EdgeError::NonFinite {
-                what: "vortex impulse (state diverged)",
-            });
-        }
-        let rate = (i_after - i_before) / dt;
-        self.time += dt;
-        self.u = u_next;
-        self.amalgamate_and_remove();
-        self.sum_gamma_eta = self.vortices.iter().map(|v| v.gamma * v.position.im).sum();
-        Ok(EdgeStep {
-            force: 2.0 * self.params.density * rate,
-            impulse: self.impulse(),
-            impulse_rate: Complex64::new(0.0, 2.0 * rate),
-            gamma_shed,
-        })
+        self.finish_step(dt, u_next, i_before, gamma_shed)
     }
 
     /// [`Self::step`] for [`Shedding::BrownMichael`]: (1) the segment rule
@@ -510,14 +481,31 @@ impl EdgeVortex {
         let i_before = self.sum_gamma_eta - annihilated;
         let (growth, discarded) = self.convect_brown_michael(dt, self.u, u_next, born != 0.0);
         let gamma_shed = if discarded { 0.0 } else { born + growth };
+        self.finish_step(dt, u_next, i_before, gamma_shed)
+    }
+
+    /// The end of a step of either shedding model: the force from the change
+    /// of the impulse `sum Gamma eta` from `i_before` (the impulse at the
+    /// start, less what annihilation removed) to the end, then removal and
+    /// amalgamation. A vortex that crossed the wall, or came back to the edge
+    /// closer than half its release distance, is absorbed there: it
+    /// contributes nothing to the impulse at the end of the step; the growing
+    /// Brown-Michael vortex (attached to the edge by its feeding cut) only by
+    /// crossing the wall.
+    fn finish_step(
+        &mut self,
+        dt: f64,
+        u_next: f64,
+        i_before: f64,
+        gamma_shed: f64,
+    ) -> Result<EdgeStep, EdgeError> {
         let n = self.vortices.len();
         let i_after: f64 = self
             .vortices
             .iter()
             .enumerate()
             .map(|(k, v)| {
-                let is_growing = self.growing && k + 1 == n;
-                let gone = if is_growing {
+                let gone = if self.growing && k + 1 == n {
                     !(v.position.im > 0.0)
                 } else {
                     absorbed(v, self.params.core_factor)
@@ -712,6 +700,17 @@ impl EdgeVortex {
         s
     }
 
+    /// Remove the newborn Brown-Michael vortex (the last one) and shorten
+    /// the stage buffers to match; returns the remaining vortex count.
+    fn discard_newborn(&mut self, s: &mut Scratch) -> usize {
+        self.vortices.pop();
+        let n = self.vortices.len();
+        for v in [&mut s.start, &mut s.k1, &mut s.k2] {
+            v.truncate(n);
+        }
+        n
+    }
+
     /// Heun convection for the Brown-Michael model in `n_sub` equal
     /// sub-steps (chosen from the first-stage velocities so that no vortex
     /// moves more than [`MAX_RELATIVE_MOVE`] times its distance to the wall
@@ -743,15 +742,11 @@ impl EdgeVortex {
             // flow's demand for circulation of its sign is falling) is not
             // shed: it is discarded, and the Kutta condition waits for the
             // next step.
-            self.vortices.pop();
             discarded = true;
-            n -= 1;
+            n = self.discard_newborn(&mut s);
             if n == 0 {
                 self.scratch = s;
                 return (0.0, true);
-            }
-            for v in [&mut s.start, &mut s.k1, &mut s.k2] {
-                v.truncate(n);
             }
             self.bm_rates(u0, u_dot, &mut s.k1);
         }
@@ -766,15 +761,11 @@ impl EdgeVortex {
             if !(r <= MAX_RELATIVE_MOVE * MAX_SUBSTEPS as f64) {
                 self.growing = false;
                 if newborn && !discarded {
-                    self.vortices.pop();
                     discarded = true;
-                    n -= 1;
+                    n = self.discard_newborn(&mut s);
                     if n == 0 {
                         self.scratch = s;
                         return (0.0, true);
-                    }
-                    for v in [&mut s.start, &mut s.k1, &mut s.k2] {
-                        v.truncate(n);
                     }
                 }
                 self.bm_rates(u0, u_dot, &mut s.k1);

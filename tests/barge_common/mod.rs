@@ -207,3 +207,18 @@ pub fn chi2_quantile(nu: f64, z: f64) -> f64 {
     let a = 2.0 / (9.0 * nu);
     nu * (1.0 - a + z * a.sqrt()).powi(3)
 }
+
+/// Least-squares fit of `c0 + c1 t + p cos(w t) + q sin(w t)` (the linear
+/// term detrends a slow drift, e.g. the free sway); returns the complex
+/// amplitude `p + i q` (so `x = Re{(p + i q) e^{-i w t}}`).
+pub fn harmonic_fit(t: &[f64], x: &[f64], w: f64) -> Complex64 {
+    let a = nalgebra::DMatrix::from_fn(t.len(), 4, |i, j| match j {
+        0 => 1.0,
+        1 => t[i],
+        2 => (w * t[i]).cos(),
+        _ => (w * t[i]).sin(),
+    });
+    let b = nalgebra::DVector::from_column_slice(x);
+    let sol = a.svd(true, true).solve(&b, 1e-14).unwrap();
+    Complex64::new(sol[2], sol[3])
+}
